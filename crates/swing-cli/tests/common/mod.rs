@@ -1,7 +1,7 @@
 //! Helpers shared by the integration tests: run the `swing` binary, read its CSV output.
 #![allow(dead_code)]
 
-use std::path::Path;
+use std::path::{Path, PathBuf};
 use std::process::{Command, Output};
 
 /// Runs `swing` with `args`.
@@ -75,4 +75,20 @@ pub fn run_on_file(
         out_dir.to_str().unwrap(),
     ]);
     (out.status.code(), text(&out).1, files(&out_dir))
+}
+
+/// The thesis swing's synthetic capture (swing-core's synthesiser, default options) written as the
+/// C3D file `dir/name`.
+pub fn thesis_capture_c3d(dir: &Path, name: &str) -> PathBuf {
+    let thesis = swing_core::Swing::lin_2004();
+    let path = dir.join(name);
+    swing_core::capture::synthesize(
+        thesis.motion(),
+        thesis.model().links(),
+        &swing_core::capture::SynthesisOptions::default(),
+    )
+    .expect("the thesis swing synthesises")
+    .write_c3d(&path)
+    .expect("the synthetic capture is written");
+    path
 }

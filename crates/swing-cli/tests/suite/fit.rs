@@ -15,7 +15,7 @@
 use crate::common;
 use crate::generated_region::check_generated_region;
 use crate::shared_data;
-use common::{files, swing, text};
+use common::{files, swing, text, thesis_capture_c3d};
 use serde_json::Value;
 
 fn refused(vary: &[&str], names: &str) {
@@ -51,20 +51,6 @@ fn a_bad_vary_is_refused_with_one_line() {
     refused(&["loft"], "KEY=START:STOP:STEP");
 }
 
-fn synthetic(dir: &std::path::Path) -> std::path::PathBuf {
-    let thesis = swing_core::Swing::lin_2004();
-    let path = dir.join("synthetic.c3d");
-    swing_core::capture::synthesize(
-        thesis.motion(),
-        thesis.model().links(),
-        &swing_core::capture::SynthesisOptions::default(),
-    )
-    .unwrap()
-    .write_c3d(&path)
-    .unwrap();
-    path
-}
-
 fn json(out: &std::process::Output) -> Value {
     let (stdout, stderr) = text(out);
     assert!(out.status.success(), "{stderr}");
@@ -76,7 +62,7 @@ const SEARCH: [&str; 4] = ["--starts", "2", "--max-iterations", "20"];
 #[test]
 fn the_own_head_mass_reproduces_the_replica_bit_for_bit() {
     let dir = tempfile::tempdir().unwrap();
-    let file = synthetic(dir.path());
+    let file = thesis_capture_c3d(dir.path(), "synthetic.c3d");
     let file = file.to_str().unwrap();
     let mut replica_args = vec!["optimize", "--replica", file, "--json"];
     replica_args.extend(SEARCH);

@@ -4,7 +4,7 @@
 //! no `-0.0` in a straight shot's summary.
 use crate::common;
 
-use common::{files, swing, text};
+use common::{files, swing, text, thesis_capture_c3d};
 use std::path::Path;
 
 /// A torque file that sets its start (the thesis' top of the backswing, β = α − 180° + wrist cock)
@@ -174,16 +174,7 @@ fn bad_input_is_exit_2_with_a_readable_line() {
     assert_eq!(run.status.code(), Some(2), "{err}");
     assert!(err.len() < 300 && err.contains("1e-301"), "{err}");
     // A Butterworth cut-off that leaves no finite filter: bad input, not a machine failure.
-    let capture = dir.path().join("c.c3d");
-    let swing_core_swing = swing_core::Swing::lin_2004();
-    swing_core::capture::synthesize(
-        swing_core_swing.motion(),
-        swing_core_swing.model().links(),
-        &swing_core::capture::SynthesisOptions::default(),
-    )
-    .unwrap()
-    .write_c3d(&capture)
-    .unwrap();
+    let capture = thesis_capture_c3d(dir.path(), "c.c3d");
     refused(
         &[
             "capture",
@@ -380,16 +371,7 @@ fn a_full_stdout_writes_no_output_files() {
 #[test]
 fn gravity_on_a_replica_that_has_it_already_is_refused() {
     let dir = tempfile::tempdir().unwrap();
-    let capture = dir.path().join("c.c3d");
-    let thesis = swing_core::Swing::lin_2004();
-    swing_core::capture::synthesize(
-        thesis.motion(),
-        thesis.model().links(),
-        &swing_core::capture::SynthesisOptions::default(),
-    )
-    .unwrap()
-    .write_c3d(&capture)
-    .unwrap();
+    let capture = thesis_capture_c3d(dir.path(), "c.c3d");
     refused(
         &[
             "optimize",
@@ -404,16 +386,7 @@ fn gravity_on_a_replica_that_has_it_already_is_refused() {
 #[test]
 fn a_seed_without_draws_is_refused() {
     let dir = tempfile::tempdir().unwrap();
-    let capture = dir.path().join("c.c3d");
-    let thesis = swing_core::Swing::lin_2004();
-    swing_core::capture::synthesize(
-        thesis.motion(),
-        thesis.model().links(),
-        &swing_core::capture::SynthesisOptions::default(),
-    )
-    .unwrap()
-    .write_c3d(&capture)
-    .unwrap();
+    let capture = thesis_capture_c3d(dir.path(), "c.c3d");
     refused(
         &[
             "capture",

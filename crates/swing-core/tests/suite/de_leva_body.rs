@@ -9,7 +9,7 @@
 use swing_core::analysis::{BodySource, Golfer, Sex};
 use swing_core::forward::{cited_peak_torque, GeneratorParams, GeneratorSwing, TorqueGenerator};
 use swing_core::optimize::body_model;
-use swing_core::{Coordinate, Model};
+use swing_core::{Coordinate, Link, Model};
 
 const MASS: f64 = 80.0;
 const HEIGHT: f64 = 1.80;
@@ -18,6 +18,19 @@ fn close(what: &str, ours: f64, hand: f64, tolerance: f64) {
     assert!(
         (ours - hand).abs() <= tolerance,
         "{what}: ours {ours}, hand calculation {hand} (tolerance {tolerance})"
+    );
+}
+
+/// Link `which`'s mass, mass-centre distance and moment of inertia about its proximal joint (parallel
+/// axes from its own centre) against the hand calculation's, to 1e-12.
+fn close_link(which: &str, link: &Link, mass: f64, com_distance: f64, about_joint: f64) {
+    close(&format!("m{which}"), link.mass, mass, 1e-12);
+    close(&format!("d{which}"), link.com_distance, com_distance, 1e-12);
+    close(
+        &format!("I{which}"),
+        link.inertia + link.mass * link.com_distance.powi(2),
+        about_joint,
+        1e-12,
     );
 }
 
@@ -64,15 +77,8 @@ fn links_match_a_hand_calculation_from_the_table_rows() {
         + m_ua * c_ua * c_ua
         + in_plane(m_fa, l_fa, 0.276, 0.265)
         + m_fa * c_fa * c_fa;
-    close("m2", links.arm.mass, m2, 1e-12);
     close("L2", links.arm.length, l_ua + l_fa, 1e-12);
-    close("d2", links.arm.com_distance, d2, 1e-12);
-    close(
-        "I2 about the shoulder",
-        links.arm.inertia + m2 * d2 * d2,
-        about_shoulder,
-        1e-12,
-    );
+    close_link("2 (about the shoulder)", &links.arm, m2, d2, about_shoulder);
     // Club link: the thesis shaft's 0.1 kg as a uniform rod over L3, and the lead hand (0.61 %,
     // WJC–MET3 86.2 mm, CM 79.00 %, r 62.8/51.3 %) out along the shaft from the wrist.
     let (m_s, l3) = (t.shaft.mass, t.shaft.length);
@@ -83,14 +89,7 @@ fn links_match_a_hand_calculation_from_the_table_rows() {
         + m_s * (0.5 * l3).powi(2)
         + in_plane(m_h, l_h, 0.628, 0.513)
         + m_h * (0.79 * l_h).powi(2);
-    close("m3", links.shaft.mass, m3, 1e-12);
-    close("d3", links.shaft.com_distance, d3, 1e-12);
-    close(
-        "I3 about the wrist",
-        links.shaft.inertia + m3 * d3 * d3,
-        about_wrist,
-        1e-12,
-    );
+    close_link("3 (about the wrist)", &links.shaft, m3, d3, about_wrist);
 }
 
 #[test]
