@@ -69,21 +69,28 @@ try {
       `redraw median ${at(sorted('draw'), 0.5).toFixed(2)} ms`,
   );
   // Page interactive (issue 25): fresh pages (a new browser context each, so nothing is cached)
-  // navigated to the site, timed from navigation to the end of the first update, which draws the
-  // first charts (`swingPage.interactiveMs`, on the page's own clock, whose origin is the navigation).
+  // navigated to the site, timed from navigation to the first frame painted with the charts in view
+  // (`swingPage.interactiveMs`), and to every panel built and drawn (`completeMs`), both on the page's
+  // own clock, whose origin is the navigation.
   const loads = [];
   for (let k = 0; k < LOADS; k++) {
     const context = await browser.newContext({ viewport: { width: 1400, height: 1500 } });
     const fresh = await context.newPage();
     await fresh.goto(server.url);
     await fresh.waitForFunction(() => window.swingPage?.ready === true);
-    loads.push(await fresh.evaluate(() => window.swingPage.interactiveMs));
+    loads.push(await fresh.evaluate(() => ({ interactive: window.swingPage.interactiveMs, complete: window.swingPage.completeMs })));
     await context.close();
   }
-  loads.sort((a, b) => a - b);
+  const median = (key) => {
+    const values = loads.map((l) => l[key]).sort((a, b) => a - b);
+    return { median: values[Math.floor(values.length / 2)], min: values[0], max: values.at(-1) };
+  };
+  const interactive = median('interactive');
+  const complete = median('complete');
   console.log(
-    `page interactive (first chart drawn) ${loads[Math.floor(loads.length / 2)].toFixed(0)} ms after navigation ` +
-      `(median of ${loads.length} fresh loads; min ${loads[0].toFixed(0)}, max ${loads.at(-1).toFixed(0)})`,
+    `page interactive (first chart drawn) ${interactive.median.toFixed(0)} ms after navigation ` +
+      `(median of ${loads.length} fresh loads; min ${interactive.min.toFixed(0)}, max ${interactive.max.toFixed(0)}); ` +
+      `every panel built and drawn ${complete.median.toFixed(0)} ms (min ${complete.min.toFixed(0)}, max ${complete.max.toFixed(0)})`,
   );
 } finally {
   await browser.close();

@@ -157,8 +157,13 @@ def targets(native, avx2, table):
 
     interactive = find(log("page"), r"interactive \(first chart drawn\) ([\d.]+) ms after navigation")
     if interactive:
-        table.add("page interactive: first chart drawn after navigation (headless Chromium)",
+        table.add("page interactive: first frame painted with the charts in view, after navigation "
+                  "(headless Chromium, median of fresh loads)",
                   f"{interactive[0]:.0f} ms", "≤ 300 ms", interactive[0] <= 300)
+        complete = find(log("page"), r"every panel built and drawn ([\d.]+) ms")
+        if complete:
+            table.add("page: every panel built and drawn (torque-driven golfer, ball, capture), after navigation",
+                      f"{complete[0]:.0f} ms")
     else:
         table.missing("page interactive: first chart drawn after navigation", "≤ 300 ms")
     size = find(log("wasm-size"), r"swing_wasm_bg.wasm: (\d+) bytes")

@@ -2,7 +2,7 @@
 // the stick figure and the CSV download. No physics here: the numbers all come from swing-core.
 
 import init, { SwingRun, defaults, parameters, choices, timeSeriesColumns } from './pkg/swing_wasm.js';
-import { lineChart, stickFigure, stickPoints, STICK_COLUMNS } from './plot.js';
+import { chartState, lineChart, stickFigure, stickPoints, STICK_COLUMNS } from './plot.js';
 import { player } from './player.js';
 import { initForward, updateForward } from './forward.js';
 import { feedFlight, isBallLinkKey, readBallLink, setBallLinks, ballLinkValues, onBallLinkChange } from './flight.js';
@@ -39,11 +39,14 @@ const DEGREES_PER_RADIAN = 180 / Math.PI;
 const $ = (id) => document.getElementById(id);
 
 /**
- * What tests and curious people can read: per-update timings (ms), the page's condition, the time from
- * navigation to the first chart drawn (`interactiveMs`), and whether a
- * throttled write of the settings into the URL is still to come (`urlPending`).
+ * What tests and curious people can read: per-update timings (ms), the page's condition, the times
+ * from navigation to the first frame painted with the charts in view (`interactiveMs`) and to every
+ * panel built and drawn (`completeMs`, when `ready` turns true), and whether a throttled write of the
+ * settings into the URL is still to come (`urlPending`); `chartsInFirstFrame`: the charts that frame drew.
  */
-const page = { ready: false, updates: 0, timings: [], lastError: null, urlPending: false, interactiveMs: null };
+const page = {
+  ready: false, updates: 0, timings: [], lastError: null, urlPending: false, interactiveMs: null, completeMs: null,
+};
 window.swingPage = page;
 
 let pageDefaults;
@@ -327,7 +330,8 @@ function update() {
   shown = { run, ...data };
   state = { ...typed };
   // Canvases first: they read their boxes' sizes, which is free only before any DOM text changes.
-  renderFigures();
+  // The first load draws the charts in view only; the rest follow once that frame is painted.
+  renderFigures({ inViewOnly: !restBuilt });
   clearErrors();
   renderReadouts();
   const drawn = performance.now();
@@ -337,9 +341,17 @@ function update() {
   $('status').textContent =
     `${data.samples} samples recomputed in ${timing.compute.toFixed(1)} ms and redrawn in ${timing.draw.toFixed(1)} ms.`;
   writeUrl();
+  if (restBuilt) updatePanels();
+}
+
+/** The panels that follow the left one's swing: the torque-driven golfer and the ball. */
+function updatePanels() {
   updateForward(settingsFor(state));
   feedFlight({ swing: settingsFor(state) });
 }
+
+/** Whether the panels below the first screen are built (see `buildRest`); until then `update` skips them. */
+let restBuilt = false;
 
 /** Sets `el`'s text only when it differs: an unchanged text then costs no layout. */
 function setText(el, text) {
@@ -478,10 +490,18 @@ function chartSeries(columns) {
   );
 }
 
-function renderFigures() {
+/** Whether any of `element`'s box lies inside the window (the page's first screen, before any scroll). */
+function inView(element) {
+  const box = element.getBoundingClientRect();
+  return box.bottom > 0 && box.top < window.innerHeight && box.right > 0 && box.left < window.innerWidth;
+}
+
+/** Every chart of the prescribed swing and its stick figure; `inViewOnly`: only those on screen. */
+function renderFigures({ inViewOnly = false } = {}) {
   const t = shown.columns.t_s;
   const index = scrubIndex();
   CHARTS.forEach((chart, k) => {
+    if (inViewOnly && !inView($(chart.id))) return;
     lineChart($(chart.id), {
       title: chart.title,
       note: [chart.note, chart.kappa ? `club-head convention ${shown.convention}` : undefined].filter(Boolean).join('; ') || undefined,
@@ -699,7 +719,6 @@ async function main() {
   page.urlProblems = link.problems;
   showControls();
   wire();
-  initCapture();
   // The units switch redraws the readouts and the charts that have a unit to convert (web/units.js).
   onUnitsChange(() => {
     if (!shown) return;
@@ -707,11 +726,35 @@ async function main() {
     renderFigures();
     renderReadouts();
   });
-  initForward({ wireControls, swingSettings: () => settingsFor(state), page, names: NAMES });
   update();
-  // Milliseconds from navigation (performance's time origin) to the first chart drawn, for
-  // scripts/bench-page.mjs (issue 25: interactive within 300 ms).
+  afterNextPaint(buildRest);
+}
+
+/**
+ * Runs `task` after the next frame is painted: an animation-frame callback runs before that frame's
+ * rendering, and a task it posts runs after it.
+ */
+function afterNextPaint(task) {
+  requestAnimationFrame(() => setTimeout(task, 0));
+}
+
+/**
+ * The rest of the page, once its first screen is painted: the capture and torque-driven panels, the
+ * charts below the first screen and the panels that follow the swing. The first frame waits for none
+ * of them (issue 25: interactive within 300 ms of navigation; scripts/bench-page.mjs measures both).
+ */
+function buildRest() {
+  // Milliseconds from navigation (performance's time origin), on the page's own clock.
   page.interactiveMs = performance.now();
+  page.chartsInFirstFrame = CHARTS.map((chart) => chart.id).filter((id) => chartState($(id)) !== null);
+  initCapture();
+  initForward({ wireControls, swingSettings: () => settingsFor(state), page, names: NAMES });
+  restBuilt = true;
+  if (shown) {
+    renderFigures();
+    updatePanels();
+  }
+  page.completeMs = performance.now();
   page.ready = true;
 }
 

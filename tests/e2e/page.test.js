@@ -7,7 +7,7 @@ import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
 import { mkdir, readFile, writeFile } from 'node:fs/promises';
 import path from 'node:path';
-import { serveWeb, launchBrowser, swingRun, printedValue, artifacts } from './harness.js';
+import { serveWeb, launchBrowser, swingRun, printedValue, artifacts, webRoot } from './harness.js';
 
 /** The page's grid (web/app.js PAGE_SAMPLES); the CLI is asked for the same. */
 const SAMPLES = 1001;
@@ -261,5 +261,56 @@ test('gravity on an inclined plane reaches the model as swing run --gravity --pl
   assert.ok(csv === cli.csv, 'the downloaded CSV with gravity differs from swing run --gravity --plane-angle 60\'s timeseries.csv');
   await p.screenshot({ path: path.join(artifacts, 'page-gravity-60.png'), fullPage: true });
   await p.close();
+  assertNoProblems();
+});
+
+/** The modules `file` (a path under web/) imports statically, as paths under web/, and theirs in turn. */
+async function staticImports(file, seen = new Set()) {
+  const source = await readFile(path.join(webRoot, file), 'utf8');
+  for (const [, spec] of source.matchAll(/^import\s[^;]*?from\s+'(\.\/[^']+)';/gms)) {
+    const target = path.posix.normalize(path.posix.join(path.posix.dirname(file), spec));
+    if (!seen.has(target)) {
+      seen.add(target);
+      await staticImports(target, seen);
+    }
+  }
+  return seen;
+}
+
+test('the page asks at once for every module its first chart waits for, and for the wasm module', async () => {
+  const html = await readFile(path.join(webRoot, 'index.html'), 'utf8');
+  const preloaded = new Set([...html.matchAll(/<link rel="modulepreload" href="([^"]+)">/g)].map((m) => m[1]));
+  const imported = await staticImports('app.js');
+  assert.deepEqual([...preloaded].sort(), [...imported].sort(), 'index.html\'s modulepreload links against app.js\'s static import graph');
+  // The glue fetches its module next to itself; the preload must name that URL, fetched the same way.
+  const glue = await readFile(path.join(webRoot, 'pkg', 'swing_wasm.js'), 'utf8');
+  assert.match(glue, /new URL\('swing_wasm_bg\.wasm', import\.meta\.url\)/, 'where the wasm-bindgen glue fetches its module');
+  assert.match(html, /<link rel="preload" href="pkg\/swing_wasm_bg\.wasm" as="fetch" type="application\/wasm" crossorigin>/);
+  const wasmFetches = await page.evaluate(() =>
+    performance.getEntriesByType('resource').filter((r) => r.name.endsWith('/pkg/swing_wasm_bg.wasm')).length);
+  assert.equal(wasmFetches, 1, 'the preloaded wasm module is the one the page instantiates (fetched once)');
+});
+
+test('the first frame shows the charts in view; those below follow, and every chart outside a closed panel is drawn when the page is ready', async () => {
+  const { interactiveMs, completeMs, first, drawn } = await page.evaluate(async () => {
+    const { chartState } = await import('./plot.js');
+    return {
+      interactiveMs: window.swingPage.interactiveMs,
+      completeMs: window.swingPage.completeMs,
+      first: window.swingPage.chartsInFirstFrame,
+      drawn: Object.fromEntries([...document.querySelectorAll('canvas[id^="chart-"]')]
+        .filter((c) => c.closest('details:not([open])') === null)
+        .map((c) => [c.id, chartState(c) !== null])),
+    };
+  });
+  assert.ok(interactiveMs > 0 && completeMs >= interactiveMs, `interactive at ${interactiveMs} ms, complete at ${completeMs} ms`);
+  // At 1400 × 1500 px the first screen holds the first four charts; the speed chart is below it.
+  for (const id of ['chart-moments', 'chart-roll', 'chart-joint-power', 'chart-generalised']) {
+    assert.ok(first.includes(id), `${id} is drawn in the first frame (it drew ${JSON.stringify(first)})`);
+  }
+  assert.ok(!first.includes('chart-speed'), `the speed chart, below the first screen, waits for it (it drew ${JSON.stringify(first)})`);
+  // Below the first screen at this window's size: drawn after the first frame, by the time `ready` is set.
+  assert.equal(drawn['chart-speed'], true, `the speed chart is drawn once the page is ready (charts: ${JSON.stringify(drawn)})`);
+  assert.ok(Object.values(drawn).every(Boolean), `every chart outside a closed panel is drawn: ${JSON.stringify(drawn)}`);
   assertNoProblems();
 });
