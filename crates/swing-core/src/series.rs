@@ -152,13 +152,19 @@ impl<P: Motion> Swing<P> {
             values: [[0.0; BLOCK]; TIME_SERIES.len()],
             len: 0,
         };
-        self.for_each_chunk(&grid, SamplePlan::FULL, |first, count, sample| {
-            if !block.push(count, sample) {
-                columns.append(&block);
-                block.len = 0;
-            }
-            self.summarize_chunk(&mut builder, &grid, (first, count), sample);
-        });
+        // Inlined for the dispatched copy's target features (see `Swing::summary_portable`).
+        self.for_each_chunk(
+            &grid,
+            SamplePlan::FULL,
+            #[inline(always)]
+            |first, count, sample| {
+                if !block.push(count, sample) {
+                    columns.append(&block);
+                    block.len = 0;
+                }
+                self.summarize_chunk(&mut builder, &grid, (first, count), sample);
+            },
+        );
         columns.append(&block);
         builder.finish()
     }

@@ -257,6 +257,8 @@ impl SummaryBuilder {
 
     /// One sample's contribution: time `t` (s), generalised forces and joint torques (N·m), powers (W), the head's part
     /// of `Q_β` (N·m) with the club-head speed (m/s), and the whole sample for the ends of the grid.
+    // Always inlined into `push_lanes`, for the same reason.
+    #[inline(always)]
     fn push_values(
         &mut self,
         t: f64,

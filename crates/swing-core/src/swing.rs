@@ -121,6 +121,7 @@ impl<P: Motion> Swing<P> {
     }
 
     /// Feeds `builder` with the chunk `sample` of grid samples `first .. first + count`.
+    #[inline(always)]
     pub(crate) fn summarize_chunk(
         &self,
         builder: &mut SummaryBuilder,
@@ -167,9 +168,17 @@ impl<P: Motion> Swing<P> {
         let mut builder = SummaryBuilder::new(samples, self.duration(), self.model.convention())?;
         let grid = self.grid(samples)?;
         // Only what the summary reads between the grid's ends (it evaluates the two ends whole).
-        self.for_each_chunk(&grid, SamplePlan::SUMMARY, |first, count, sample| {
-            self.summarize_chunk(&mut builder, &grid, (first, count), sample);
-        });
+        // Always inlined, as the loop around it: a closure is compiled with the target features of the
+        // function it is written in, so a call left out of line would run the baseline build of the
+        // summary's updates inside the AVX2 copy of the loop (crate::dispatch).
+        self.for_each_chunk(
+            &grid,
+            SamplePlan::SUMMARY,
+            #[inline(always)]
+            |first, count, sample| {
+                self.summarize_chunk(&mut builder, &grid, (first, count), sample);
+            },
+        );
         builder.finish()
     }
 }
