@@ -2,6 +2,7 @@
 # Every benchmark of the project, in one run (issues 5 and 14; results in BENCHMARKS.md):
 # - the NumPy baseline (scripts/bench_numpy.py): first checked against `swing run`'s timeseries.csv, then
 #   timed per sample, beside
+# - valgrind's instruction count per sample of the summary path (examples/profile_sample; load-independent),
 # - criterion on the core (the trigonometric kernels, one sample scalar and batched, whole swings, the
 #   page's workload, a 10,000-swing sweep serial and parallel; the ball's impact and flight), on forward
 #   dynamics (one right-hand side, simulations to impact) and on the swing binary (study all; the
@@ -50,6 +51,14 @@ python3 -c 'import numpy' 2>/dev/null || python3 -m pip install --quiet 'numpy>=
 cargo build --quiet --release -p swing-cli
 env -u OPENBLAS_CORETYPE python3 scripts/bench_numpy.py check target/release/swing | log numpy
 env -u OPENBLAS_CORETYPE python3 scripts/bench_numpy.py bench 1001 100001 | log numpy
+
+# Instructions per sample on the summary path, counted by valgrind (cachegrind, no cache model): unlike
+# the timings, the count does not drift with the shared machine's load. The example runs 1,000 summaries
+# of 1,001 samples, dispatched as `swing run` is (valgrind reports AVX2 and FMA when the CPU has them).
+command -v valgrind >/dev/null || apt_install valgrind
+cargo build --quiet --release -p swing-core --example profile_sample
+valgrind --tool=cachegrind --cache-sim=no --cachegrind-out-file=target/bench/cachegrind.out \
+    target/release/examples/profile_sample 2>&1 | log instructions
 
 # Their stderr too: the capture bench prints the pipeline's and the Monte Carlo's on-CPU times there.
 cargo bench -p swing-core --features capture,optimize \

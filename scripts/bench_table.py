@@ -92,6 +92,14 @@ def targets(native, avx2, table):
                   f"{summary_batched:.1f} ns", "≤ 30 ns", summary_batched <= 30)
     else:
         table.missing("one sample inside a whole-swing summary, batched", "≤ 30 ns")
+    refs = re.search(r"I\s+refs:\s+([\d,]+)", log("instructions"))
+    refs = (float(refs.group(1).replace(",", "")),) if refs else None
+    if refs is not None:
+        # examples/profile_sample: 1,000 summaries of 1,001 samples (its one-off setup is included).
+        table.add("instructions per sample inside the summary (valgrind's count, `Swing::summary`, 1,001 samples, "
+                  f"dispatched to {isa}; independent of the machine's load)", f"{refs[0] / 1.001e6:.0f}")
+    else:
+        table.missing("instructions per sample inside the summary (valgrind)")
     summary_baseline = per("swing summary/301, baseline instruction set (no dispatch)", 301)
     if summary_baseline is not None and summary_batched is not None:
         table.add("the same summary without the run-time dispatch (baseline x86-64, SSE2)",
