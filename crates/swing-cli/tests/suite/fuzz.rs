@@ -28,7 +28,9 @@
 //! `SWING_FUZZ_CASES=N` sets the cases per kind (default 48, which CI runs); a long run, e.g.
 //! `SWING_FUZZ_CASES=5000 cargo test --release -p swing-cli --test suite fuzz:: -- --nocapture`, prints how
 //! many inputs of each kind were tried and how each ended; `SWING_FUZZ_SHOW=1` prints every message.
-//! With 13 kinds of 48 cases by default, ≥ 10⁵ cases in all takes `SWING_FUZZ_CASES=8000`.
+//! Eleven kinds run N cases each (the eight of `run_kind`, arrays, impossible captures, the FIFO swap),
+//! the kill and concurrency kinds N/8 and N/16 runs, and the infeasible search a fixed few: about
+//! 11.19 N in all, so ≥ 10⁵ cases takes `SWING_FUZZ_CASES=9000` (100,687 cases).
 use crate::common;
 
 use proptest::prelude::*;
