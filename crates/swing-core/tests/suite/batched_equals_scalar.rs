@@ -18,9 +18,9 @@
 
 use swing_core::columns::{SUMMARY, TIME_SERIES};
 use swing_core::{
-    deg, ClubHead, Convention, Gravity, Joints, Kinematics, Links, Model, Motion, QuinticProfile,
-    SampleColumns, SineProfile, Smoothing, SummaryBuilder, Swing, SwingParams, SwingSummary,
-    TabulatedMotion,
+    deg, ClubHead, Convention, Coordinate, Extremes, Gravity, Joints, Kinematics, Links, Model,
+    Motion, QuinticProfile, SampleColumns, SineProfile, Smoothing, SummaryBuilder, Swing,
+    SwingParams, SwingSummary, TabulatedMotion,
 };
 
 /// Grid sizes: every remainder mod 4, tiny grids, the CLI's and the page's defaults.
@@ -34,6 +34,50 @@ fn scalar_summary<P: Motion>(swing: &Swing<P>, samples: usize) -> SwingSummary {
         builder.push(&sample);
     }
     builder.finish().unwrap()
+}
+
+/// The summary's extremes by the plainest scan there is, independent of `SummaryBuilder`: each
+/// sample's values, in grid order, through `Extremes::update` (strict comparisons: the earliest of
+/// equal extremes stays). In `SwingSummary`'s order: Q, τ, Q·q̇, τ·θ̇ (ψ, α, β, γ each), the head's
+/// part of Q_β, the club-head speed.
+fn scanned_extremes<P: Motion>(swing: &Swing<P>, samples: usize) -> Vec<Extremes> {
+    let mut scan: Vec<Extremes> = Vec::new();
+    for sample in swing.samples(samples).unwrap() {
+        let t = sample.t();
+        let mut values = Vec::new();
+        for joints in [
+            sample.moments,
+            sample.joint_torques(),
+            sample.power,
+            sample.joint_power(),
+        ] {
+            values.extend(Coordinate::ALL.map(|c| joints[c]));
+        }
+        values.extend([sample.head.release, sample.club_head_speed()]);
+        if scan.is_empty() {
+            scan = values.iter().map(|&v| Extremes::new(t, v)).collect();
+        } else {
+            for (extremes, v) in scan.iter_mut().zip(values) {
+                extremes.update(t, v);
+            }
+        }
+    }
+    scan
+}
+
+/// `summary`'s extremes in [`scanned_extremes`]' order.
+fn summary_extremes(summary: &SwingSummary) -> Vec<Extremes> {
+    let mut all = Vec::new();
+    for joints in [
+        &summary.moments,
+        &summary.joint_torques,
+        &summary.power,
+        &summary.joint_power,
+    ] {
+        all.extend(Coordinate::ALL.map(|c| joints[c]));
+    }
+    all.extend([summary.head_release_moment, summary.club_head_speed]);
+    all
 }
 
 /// Every column and the summary of `swing` on `samples` points, batched against scalar.
@@ -72,6 +116,22 @@ fn assert_batched_equals_scalar<P: Motion>(what: &str, swing: &Swing<P>, samples
         "{what}, {samples} samples: evaluate_into's summary"
     );
     let planned = swing.summary(samples).unwrap();
+    // Against a reference that shares no code with the builder: a change to how the builder keeps
+    // its extremes (e.g. lane by lane, merged at the end) cannot move both sides alike.
+    let scanned = scanned_extremes(swing, samples);
+    for (name, summary) in [
+        ("evaluate_into", &batched),
+        ("summary()", &planned),
+        ("push", &scalar_summary_value),
+    ] {
+        for (i, (ours, scan)) in summary_extremes(summary).iter().zip(&scanned).enumerate() {
+            assert_eq!(
+                format!("{ours:?}"),
+                format!("{scan:?}"),
+                "{what}, {samples} samples, {name}'s extremes of series {i} against a plain scan"
+            );
+        }
+    }
     for field in SUMMARY {
         let (lane, scalar) = (
             (field.value)(&planned),
