@@ -689,7 +689,15 @@ mod shared_capture {
 
     #[test]
     fn docs_analysis_md_shared_capture_numbers_match_the_code() {
-        let Some(s) = shared() else { return };
+        let Some(s) = shared() else {
+            // Absent data is a skip only off CI: `shared_capture_path` already failed the run when
+            // `CI` is set, and this says it where the test returns, so it cannot pass unrun there.
+            assert!(
+                std::env::var_os("CI").is_none(),
+                "the shared capture is absent and CI is set: docs/analysis.md's shared-capture regions are unchecked"
+            );
+            return;
+        };
         check("shared-across-impact", &across_impact(s));
         check("shared-smoothing", &shared_smoothing(s));
         check("shared-work-energy", &shared_work_energy(s));
